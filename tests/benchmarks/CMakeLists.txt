@@ -1,0 +1,10 @@
+# Google Benchmark programs: built with the project, run by hand (see docs/benchmarks.md).
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmark.cc)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE boresight_calib benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+  boresight_warnings(${name})
+endforeach()
