@@ -4,3 +4,4 @@ boresight_library(boresight_apps DIR apps
 add_executable(boresight main.cc)
 target_link_libraries(boresight PRIVATE boresight_apps)
 boresight_warnings(boresight)
+target_compile_definitions(boresight_apps PUBLIC BORESIGHT_VERSION="${PROJECT_VERSION}")

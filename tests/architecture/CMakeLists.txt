@@ -9,6 +9,8 @@ function(boresight_include_probe name source lib header expect)
     COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -DTARGET=${name}
             -DHEADER=${CMAKE_SOURCE_DIR}/${header} -DEXPECT=${expect}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_probe.cmake)
+  # The probes build in the project's build tree: one build at a time.
+  set_tests_properties(architecture.${name} PROPERTIES RESOURCE_LOCK build_tree)
 endfunction()
 
 boresight_include_probe(calib_sees_calib calib_includes_calib.cc boresight_calib
