@@ -52,6 +52,16 @@ void ResectJob::Check() const {
     throw std::invalid_argument("world_frame: '" + world_frame +
                                 "' is not one of local_enu, utm, geodetic, target");
   }
+  if (world_frame == "geodetic") {
+    throw std::invalid_argument(
+        "world_frame: geodetic control points (degrees) cannot be used directly; convert them to "
+        "local_enu or utm metres first");
+  }
+  if (!bundle_adjustment && !bundle.self_calibrate.empty()) {
+    throw std::invalid_argument(
+        "bundle.self_calibrate: self-calibration needs the bundle adjustment "
+        "(bundle_adjustment: true, no --no-bundle-adjustment)");
+  }
   if (num_threads < 1) throw std::invalid_argument("num_threads: must be at least 1");
   resection.Check();
   bundle.Check();

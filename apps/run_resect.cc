@@ -105,6 +105,29 @@ void PrintTable(const std::vector<PoseRecord>& poses, std::ostream& out) {
   out.unsetf(std::ios::fixed);
 }
 
+// The self-calibrated terms with their sigmas, and the check points' differences to the survey.
+void PrintCameraAndCheckPoints(const ResectReport& report, const std::vector<PointRecord>& points,
+                               std::ostream& out) {
+  bool any = false;
+  for (const IntrinsicTerm& t : report.intrinsic_terms) {
+    if (!t.estimated) continue;
+    if (!any) out << "self-calibration:";
+    any = true;
+    out << "  " << t.name << " = " << std::setprecision(6) << t.value << " +- "
+        << std::setprecision(2) << t.sigma;
+  }
+  if (any) out << "\n";
+  for (const PointRecord& p : points) {
+    if (p.role != "free") continue;
+    out << "check point " << p.id << ": adjusted - surveyed = (" << std::fixed
+        << std::setprecision(4) << p.adjusted_minus_surveyed_m.x() << ", "
+        << p.adjusted_minus_surveyed_m.y() << ", " << p.adjusted_minus_surveyed_m.z()
+        << ") m, sigma (" << p.sigma_in_world_m.x() << ", " << p.sigma_in_world_m.y() << ", "
+        << p.sigma_in_world_m.z() << ") m\n";
+    out.unsetf(std::ios::fixed);
+  }
+}
+
 template <typename Write>
 void WriteFile(const std::filesystem::path& path, Write write) {
   // Written beside the target and renamed, so a failed run never leaves a half-written file.
@@ -178,7 +201,8 @@ int Resect(const ResectJob& job) {
   report.camera = camera;
   report.inputs = {
       {"control", job.control}, {"observations", job.observations}, {"camera", job.camera}};
-  const bool run_bundle = job.bundle_adjustment || !job.bundle.self_calibrate.empty();
+  std::vector<PointRecord> points;
+  const bool run_bundle = job.bundle_adjustment;
   if (run_bundle) {
     for (const ImageObservation& o : observations) {
       if (solved.count(o.image_name) != 0) input.observations.push_back(o);
@@ -191,6 +215,10 @@ int Resect(const ResectJob& job) {
     if (!ba.success) {
       std::cerr << "error: bundle adjustment failed: " << ba.message << "\n";
       return kExitSolveFailed;
+    }
+    for (const BundlePointResult& point : ba.points) {
+      points.push_back({point.id, point.role, point.point_in_world_m, point.sigma_in_world_m,
+                        point.adjusted_minus_surveyed_m, point.num_observations});
     }
     report.bundle_adjusted = true;
     report.bundle_sigma0 = ba.sigma0;
@@ -221,6 +249,7 @@ int Resect(const ResectJob& job) {
     }
     for (int i : estimated_index) {
       std::vector<double> row;
+      row.reserve(estimated_index.size());
       for (int j : estimated_index) row.push_back(ba.camera_correlation(i, j));
       report.intrinsic_correlation.push_back(row);
     }
@@ -235,6 +264,9 @@ int Resect(const ResectJob& job) {
   std::filesystem::create_directories(out);
   WriteFile(out / "poses.csv", [&](std::ostream& s) { WritePosesCsv(s, poses); });
   WriteFile(out / "poses.json", [&](std::ostream& s) { WritePosesJson(s, report); });
+  if (report.bundle_adjusted) {
+    WriteFile(out / "points.csv", [&](std::ostream& s) { WritePointsCsv(s, points); });
+  }
   WriteFile(out / "residuals.csv", [&](std::ostream& s) { WriteResidualsCsv(s, residuals); });
   WriteFile(out / "camera.yaml", [&](std::ostream& s) {
     CameraYamlWriteOptions options;
@@ -251,6 +283,7 @@ int Resect(const ResectJob& job) {
   });
 
   PrintTable(poses, std::cout);
+  PrintCameraAndCheckPoints(report, points, std::cout);
   const size_t failed = poses.size() - solved.size();
   int rejected = 0;
   for (const ObservationResidual& r : residuals) rejected += r.rejected ? 1 : 0;
@@ -262,7 +295,7 @@ int Resect(const ResectJob& job) {
               << ", redundancy " << report.bundle_redundancy;
   }
   std::cout << "\nwritten: " << (out / "poses.csv").string() << ", poses.json, residuals.csv, "
-            << "camera.yaml\n";
+            << (report.bundle_adjusted ? "points.csv, " : "") << "camera.yaml\n";
   return kExitOk;
 }
 

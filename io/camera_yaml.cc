@@ -76,7 +76,7 @@ std::map<std::string, Entry> ReadEntries(const YAML::Node& root, const std::stri
       throw InputError(source, line, "",
                        "a key must be a plain name (known keys: " + std::string(kKnownKeys) + ")");
     }
-    const std::string key = key_node.Scalar();
+    const std::string& key = key_node.Scalar();
     if (!IsKnownKey(key)) {
       throw InputError(source, line, key,
                        "unknown key (known keys: " + std::string(kKnownKeys) + ")");

@@ -190,6 +190,34 @@ void WritePosesJson(std::ostream& out, const ResectReport& report) {
   if (!out) throw std::runtime_error("poses.json: write failed");
 }
 
+void WritePointsCsv(std::ostream& out, const std::vector<PointRecord>& points) {
+  out << "# boresight adjusted points in the world frame, metres; difference = adjusted - "
+         "surveyed\n";
+  const std::vector<std::string> header = {"id",
+                                           "role",
+                                           "x_m",
+                                           "y_m",
+                                           "z_m",
+                                           "sigma_x_m",
+                                           "sigma_y_m",
+                                           "sigma_z_m",
+                                           "difference_x_m",
+                                           "difference_y_m",
+                                           "difference_z_m",
+                                           "observations"};
+  WriteCsvRecord(out, header);
+  for (const PointRecord& p : points) {
+    const bool control = p.role != "tie";
+    std::vector<std::string> row = {p.id, p.role};
+    for (int i = 0; i < 3; ++i) row.push_back(Text(p.point_in_world_m[i]));
+    for (int i = 0; i < 3; ++i) row.push_back(Text(p.sigma_in_world_m[i]));
+    for (int i = 0; i < 3; ++i) row.push_back(control ? Text(p.adjusted_minus_surveyed_m[i]) : "");
+    row.push_back(std::to_string(p.num_observations));
+    WriteCsvRecord(out, row);
+  }
+  if (!out) throw std::runtime_error("points.csv: write failed");
+}
+
 void WriteResidualsCsv(std::ostream& out, const std::vector<ObservationResidual>& residuals) {
   out << "# boresight observation residuals: observed minus projected, pixels\n";
   const std::vector<std::string> header = {

@@ -48,6 +48,16 @@ struct IntrinsicTerm {
   bool estimated = false;
 };
 
+// One adjusted point of the bundle adjustment.
+struct PointRecord {
+  std::string id;
+  std::string role;  // fixed, weighted, free (check point) or tie
+  Eigen::Vector3d point_in_world_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sigma_in_world_m = Eigen::Vector3d::Zero();           // zero when fixed
+  Eigen::Vector3d adjusted_minus_surveyed_m = Eigen::Vector3d::Zero();  // control points only
+  int num_observations = 0;
+};
+
 struct ResectReport {
   std::string software_version;
   std::string world_frame;  // as declared by the campaign (local_enu, utm, target, ...)
@@ -67,6 +77,9 @@ struct ResectReport {
 void WritePosesCsv(std::ostream& out, const std::vector<PoseRecord>& poses);
 // poses.json: a conventions block, the inputs, the camera, every pose and the adjustment summary.
 void WritePosesJson(std::ostream& out, const ResectReport& report);
+// points.csv: every adjusted point with its role, sigma and (control points) the difference to
+// its surveyed coordinates; for check points (role free) that difference is the accuracy check.
+void WritePointsCsv(std::ostream& out, const std::vector<PointRecord>& points);
 // residuals.csv: every observation used or rejected, with residual (observed - projected), test
 // statistic and reason.
 void WriteResidualsCsv(std::ostream& out, const std::vector<ObservationResidual>& residuals);

@@ -47,6 +47,16 @@ if(CLANG_FORMAT)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.cmake)
 endif()
 
+find_program(RUN_CLANG_TIDY NAMES run-clang-tidy run-clang-tidy-14)
+if(RUN_CLANG_TIDY)
+  cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
+  add_test(NAME style.clang_tidy
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
+            -DRUN_CLANG_TIDY=${RUN_CLANG_TIDY} -DJOBS=${cores}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/style/check_tidy.cmake)
+  set_tests_properties(style.clang_tidy PROPERTIES TIMEOUT 1800 PROCESSORS ${cores})
+endif()
+
 if(BORESIGHT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

@@ -32,7 +32,7 @@ Eigen::Vector2d DistortNormalizedPoint(
     const double r4 = r2 * r2;
     const double r6 = r4 * r2;
     Eigen::Matrix<double, 2, kNumDistortionCoefficients>& jacobian = *d_distorted_d_coefficients;
-    jacobian.col(kK1 - kK1) << x * r2, y * r2;
+    jacobian.col(0) << x * r2, y * r2;  // column k - kK1 for each coefficient k
     jacobian.col(kK2 - kK1) << x * r4, y * r4;
     jacobian.col(kP1 - kK1) << 2.0 * x * y, r2 + 2.0 * y * y;
     jacobian.col(kP2 - kK1) << r2 + 2.0 * x * x, 2.0 * x * y;

@@ -16,7 +16,8 @@ struct ObservationResidual {
   Eigen::Vector2d observed_px = Eigen::Vector2d::Zero();  // as measured
   Eigen::Vector2d residual_px = Eigen::Vector2d::Zero();  // observed - projected
   // Test statistic of the observation (see the producing solver): for the resection the
-  // normalised residual w = sqrt(v^T Q_vv^-1 v) / sigma0 (2 degrees of freedom), for the bundle
+  // normalised residual w = sqrt(v^T Q_vv^-1 v) of the whitened residual v (a-priori
+  // sigma0 = 1, 2 degrees of freedom), for the bundle
   // adjustment the standardised residual |v| / sigma_px.
   double test_statistic = 0.0;
   bool rejected = false;

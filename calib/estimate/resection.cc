@@ -287,6 +287,9 @@ ResectionResult ResectImage(const std::string& image_name,
       r.test_statistic = c.test_statistic;
       r.rejected = !c.used;
       r.reason = c.reason;
+      if (status != SolveStatus::kOk && c.used) {
+        r.reason = std::string("image not oriented: ") + SolveStatusName(status);
+      }
       if (status == SolveStatus::kOk) {
         const auto projected = Project(result.world_from_cam, k, c.point->point_in_world_m);
         r.residual_px = projected ? Eigen::Vector2d(c.observation->pixel_px - *projected)
@@ -296,9 +299,11 @@ ResectionResult ResectImage(const std::string& image_name,
       }
       result.residuals.push_back(r);
     }
-    result.num_used = static_cast<int>(
+    // A failed image used nothing; its rejections (if any came before the failure) stay counted.
+    const int not_rejected = static_cast<int>(
         std::count_if(candidates.begin(), candidates.end(), [](const auto& c) { return c.used; }));
-    result.num_rejected = result.num_observations - result.num_used;
+    result.num_rejected = result.num_observations - not_rejected;
+    result.num_used = status == SolveStatus::kOk ? not_rejected : 0;
     return result;
   };
 
