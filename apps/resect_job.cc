@@ -1,5 +1,6 @@
 #include "apps/resect_job.h"
 
+#include <cctype>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
@@ -38,6 +39,40 @@ void BindBundle(YamlFields& f, BundleAdjustmentOptions* o) {
   f.Int("max_outlier_rounds", &o->max_outlier_rounds);
   f.Int("max_iterations", &o->max_iterations);
   f.Bool("compute_covariance", &o->compute_covariance);
+}
+
+// 1-based line of `key` in `mapping`, 0 when it is not there.
+int KeyLine(const YAML::Node& mapping, const std::string& key) {
+  if (!mapping.IsMap()) return 0;
+  for (const auto& entry : mapping) {
+    if (entry.first.Scalar() == key) return entry.first.Mark().line + 1;
+  }
+  return 0;
+}
+
+// Runs `check` (an options struct's Check(), whose messages read "<prefix><field> ...") and turns
+// its std::invalid_argument into an InputError at the line of that field in `mapping`.
+template <typename Check>
+void CheckAt(Check check, const std::string& source, const YAML::Node& mapping,
+             const std::string& section, const std::string& prefix) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    std::string reason = e.what();
+    if (reason.rfind(prefix, 0) == 0) reason = reason.substr(prefix.size());
+    size_t end = 0;
+    while (end < reason.size() &&
+           (std::isalnum(static_cast<unsigned char>(reason[end])) != 0 || reason[end] == '_')) {
+      ++end;
+    }
+    const std::string field = reason.substr(0, end);
+    const int line = KeyLine(mapping, field);
+    if (line == 0) throw InputError(source, mapping.Mark().line + 1, section, reason);
+    std::string rest = reason.substr(end);
+    if (rest.rfind(": ", 0) == 0) rest = rest.substr(2);
+    if (!rest.empty() && rest[0] == ' ') rest = rest.substr(1);
+    throw InputError(source, line, section.empty() ? field : section + "." + field, rest);
+  }
 }
 
 }  // namespace
@@ -106,6 +141,15 @@ void ApplyResectConfig(const std::filesystem::path& path, ResectJob* job) {
     nested.Apply(node);
   });
   fields.Apply(root);
+  const YAML::Node& const_root = root;
+  if (const_root["resection"]) {
+    CheckAt([&] { loaded.resection.Check(); }, source, const_root["resection"], "resection",
+            "resection options: ");
+  }
+  if (const_root["bundle"]) {
+    CheckAt([&] { loaded.bundle.Check(); }, source, const_root["bundle"], "bundle",
+            "bundle adjustment options: ");
+  }
   for (std::string* p : {&loaded.control, &loaded.observations, &loaded.camera, &loaded.out}) {
     relative(p);
   }

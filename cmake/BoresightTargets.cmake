@@ -13,9 +13,12 @@ function(boresight_include_root name out_var)
   set(${out_var} ${root} PARENT_SCOPE)
 endfunction()
 
-# Project warnings: errors in the project's own code.
+# Project warnings: errors in the project's own code. -Wrestrict is off because g++ 12 reports
+# false positives inside std::string at -O3 (GCC bug 105329); deprecations come from Ceres' and
+# OpenCV's own headers.
 function(boresight_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -Wno-deprecated-declarations)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
+    -Wno-deprecated-declarations -Wno-restrict)
 endfunction()
 
 # boresight_library(NAME DIR dir DEPS deps...) builds every .cc below DIR into NAME.

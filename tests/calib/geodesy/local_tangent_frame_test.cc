@@ -17,12 +17,10 @@ namespace {
 
 using testing::ReadReferenceLines;
 
-constexpr double kToleranceM = 1e-6;
-constexpr double kToleranceDeg = 1e-9;
-
-// WGS84 as published: a = 6378137 m, f = 1 / 298.257223563, b = a (1 - f).
-constexpr double kWgs84AM = 6378137.0;
-constexpr double kWgs84BM = kWgs84AM * (1.0 - 1.0 / 298.257223563);
+using testing::kToleranceDeg;
+using testing::kToleranceM;
+using testing::kWgs84AM;
+using testing::kWgs84BM;
 
 TEST(LocalTangentFrameTest, EnuMatchesCartConvert) {
   const auto lines = ReadReferenceLines("cartconvert_reference.txt", "enu_from_geodetic", 9);

@@ -10,6 +10,14 @@
 
 namespace boresight::testing {
 
+// Agreement required with the reference values.
+constexpr double kToleranceM = 1e-6;
+constexpr double kToleranceDeg = 1e-9;
+
+// WGS84 as published: a = 6378137 m, f = 1 / 298.257223563, b = a (1 - f).
+constexpr double kWgs84AM = 6378137.0;
+constexpr double kWgs84BM = kWgs84AM * (1.0 - 1.0 / 298.257223563);
+
 struct ReferenceLine {
   int line_number = 0;              // 1-based line in the file, for failure messages
   std::vector<std::string> fields;  // the fields after the kind
