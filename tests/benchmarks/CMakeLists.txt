@@ -4,7 +4,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmar
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE boresight_calib benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE boresight_calib boresight_io benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
   boresight_warnings(${name})
 endforeach()
