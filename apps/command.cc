@@ -8,12 +8,14 @@
 
 namespace boresight::apps {
 
+int RunAttitude(int argc, char** argv);
 int RunResect(int argc, char** argv);
 int RunSimulateFacade(int argc, char** argv);
 
 namespace {
 
-constexpr std::array<Command, 2> kCommands = {{
+constexpr std::array<Command, 3> kCommands = {{
+    {"attitude", "attitude of the box from its raw log (paper baseline or smoother)", RunAttitude},
     {"resect", "camera poses from control points (resection + bundle adjustment)", RunResect},
     {"simulate-facade", "write a simulated façade campaign with known truth", RunSimulateFacade},
 }};

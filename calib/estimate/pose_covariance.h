@@ -24,6 +24,13 @@ Eigen::Matrix3d OmegaPhiKappaJacobian(const Eigen::Quaterniond& world_from_cam);
 Eigen::Vector3d OmegaPhiKappaSigmaRad(const Eigen::Quaterniond& world_from_cam,
                                       const Eigen::Matrix3d& rotation_covariance_rad2);
 
+// 1-sigma of (yaw, pitch, roll), radians, of ned_from_body (rotation.h convention) from the 3x3
+// covariance of its attitude error, a rotation vector in NED applied on the left:
+// ned_from_body_true = Exp(error_in_ned) * ned_from_body. By central differences; near
+// pitch = +-90 deg yaw and roll are not separable and their sigmas grow without bound.
+Eigen::Vector3d YawPitchRollSigmaRad(const Eigen::Quaterniond& ned_from_body,
+                                     const Eigen::Matrix3d& attitude_covariance_in_ned_rad2);
+
 // The pose error of `estimated` relative to `truth` in the convention above: [rotation, position].
 Vector6d PoseError(const Rigid3d& world_from_cam_truth, const Rigid3d& world_from_cam_estimated);
 

@@ -1,5 +1,6 @@
 # Fails when clang-tidy (.clang-tidy at the top of the project) reports anything in the project's
-# own sources. Needs the compile_commands.json of BINARY_DIR.
+# own sources. Needs the compile_commands.json of BINARY_DIR. (g++-only warning flags such as
+# -Wno-restrict are unknown to clang: that alone is not a finding.)
 #
 # A clean run leaves a stamp with the hash of every checked file, every project header and the
 # configuration; while that hash is unchanged the check passes at once (clang-tidy takes minutes).
@@ -25,6 +26,7 @@ endif()
 
 execute_process(
   COMMAND ${RUN_CLANG_TIDY} -p ${BINARY_DIR} -quiet -j ${JOBS}
+          -extra-arg=-Wno-unknown-warning-option
           "${SOURCE_DIR}/(calib|io|sfm_bridge|apps)/.*\\.cc$"
   RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
 string(REGEX MATCHALL "[^\n]*(error|warning): [^\n]*\\[[a-z-]+[^\n]*" findings "${out}${err}")
