@@ -14,29 +14,15 @@
 #include "calib/geometry/angles.h"
 #include "calib/geometry/rotation.h"
 #include "io/csv_table.h"
+#include "run_boresight.h"
 
 namespace boresight {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::RunBoresight;
 
 const fs::path kDataset = fs::path(BORESIGHT_SOURCE_DIR) / "datasets" / "facade_example";
-
-struct RunResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-RunResult RunBoresight(const std::string& arguments, const fs::path& folder) {
-  const fs::path log = folder / "run.log";
-  const std::string command =
-      std::string(BORESIGHT_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
 
 fs::path FreshFolder(const std::string& name) {
   const fs::path folder = fs::temp_directory_path() / ("boresight_it_" + name);
@@ -54,7 +40,7 @@ std::string Slurp(const fs::path& path) {
 
 TEST(ResectCliTest, OrientsTheExampleCampaignWithinItsSigmas) {
   const fs::path out = FreshFolder("example");
-  const RunResult run = RunBoresight(
+  const testing::CommandResult run = RunBoresight(
       "resect --config " + (kDataset / "resect.yaml").string() + " --out " + out.string(), out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("24 of 24 images oriented"), std::string::npos) << run.output;
@@ -116,9 +102,10 @@ TEST(ResectCliTest, OrientsTheExampleCampaignWithinItsSigmas) {
 
 TEST(ResectCliTest, SelfCalibrationWritesTheAdjustedCameraWithSigmas) {
   const fs::path out = FreshFolder("selfcal");
-  const RunResult run = RunBoresight("resect --config " + (kDataset / "resect.yaml").string() +
-                                         " --self-calibrate f,cx,cy,k1,k2 --out " + out.string(),
-                                     out);
+  const testing::CommandResult run =
+      RunBoresight("resect --config " + (kDataset / "resect.yaml").string() +
+                       " --self-calibrate f,cx,cy,k1,k2 --out " + out.string(),
+                   out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string camera = Slurp(out / "camera.yaml");
   EXPECT_NE(camera.find("# sigma"), std::string::npos) << camera;
@@ -139,7 +126,7 @@ TEST(ResectCliTest, BrokenObservationFileNamesTheFileAndLine) {
   const size_t start = third_row + std::string("IMG_0001.JPG,CP006,").size();
   text.replace(start, text.find(',', start) - start, "abc");
   std::ofstream(observations) << text;
-  const RunResult run =
+  const testing::CommandResult run =
       RunBoresight("resect --config " + (out / "campaign" / "resect.yaml").string() + " --out " +
                        (out / "result").string(),
                    out);
@@ -151,7 +138,8 @@ TEST(ResectCliTest, BrokenObservationFileNamesTheFileAndLine) {
 TEST(ResectCliTest, UnknownConfigKeyIsAnError) {
   const fs::path out = FreshFolder("badkey");
   std::ofstream(out / "bad.yaml") << "control: a.csv\nresection:\n  min_point: 5\n";
-  const RunResult run = RunBoresight("resect --config " + (out / "bad.yaml").string(), out);
+  const testing::CommandResult run =
+      RunBoresight("resect --config " + (out / "bad.yaml").string(), out);
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("bad.yaml:3: resection.min_point: unknown key"), std::string::npos)
       << run.output;
@@ -170,7 +158,7 @@ TEST(ResectCliTest, ImagesWithTooFewPointsFailWhileTheOthersAreSolved) {
     kept << line << "\n";
   }
   std::ofstream(out / "campaign" / "observations.csv") << kept.str();
-  const RunResult run =
+  const testing::CommandResult run =
       RunBoresight("resect --config " + (out / "campaign" / "resect.yaml").string() + " --out " +
                        (out / "result").string(),
                    out);
@@ -184,7 +172,7 @@ TEST(ResectCliTest, ImagesWithTooFewPointsFailWhileTheOthersAreSolved) {
 TEST(ResectCliTest, UnknownCommandAndHelp) {
   const fs::path out = FreshFolder("help");
   EXPECT_EQ(RunBoresight("frobnicate", out).exit_code, 2);
-  const RunResult help = RunBoresight("--help", out);
+  const testing::CommandResult help = RunBoresight("--help", out);
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("resect"), std::string::npos);
 }

@@ -19,6 +19,7 @@
 #include "calib/geodesy/local_tangent_frame.h"
 #include "calib/geometry/angles.h"
 #include "calib/geometry/rotation.h"
+#include "calib/imu/filter_options.h"
 #include "calib/imu/imu_noise.h"
 #include "calib/imu/sensor_log.h"
 
@@ -232,6 +233,44 @@ inline SimulatedRun Simulate(const Motion& motion, const SensorSettings& s) {
 inline Eigen::Vector3d AttitudeErrorInNed(const Eigen::Quaterniond& estimate,
                                           const Eigen::Quaterniond& truth) {
   return RotationVectorFromQuaternion(estimate * truth.conjugate());
+}
+
+// The test scenario shared by the smoother tests and the method comparison.
+// 600 s: static 0-20 s; constant yaw rate 15 deg/s with gentle tilts 20-110 s; coning (10 deg at
+// 0.5 Hz) 140-240 s; accelerating back and forth (up to 7 m/s^2) while turning 240-255 s; tilted
+// static poses 300-400 s; slow mixed motion 400-600 s with another accelerating burst 450-465 s.
+inline Motion MixedMotion() {
+  Motion m;
+  m.yaw0_rad = RadFromDeg(30.0);
+  m.yaw = {Rate(20, 110, RadFromDeg(15.0)), Rate(240, 255, RadFromDeg(-20.0)),
+           Sine(400, 600, RadFromDeg(60.0), 0.02)};
+  m.roll = {Sine(20, 110, RadFromDeg(10.0), 0.1), Sine(140, 240, RadFromDeg(10.0), 0.5),
+            Offset(300, 330, RadFromDeg(30.0)), Offset(375, 400, RadFromDeg(-20.0)),
+            Sine(400, 600, RadFromDeg(15.0), 0.07)};
+  m.pitch = {Sine(20, 110, RadFromDeg(8.0), 0.13, 1.0),
+             Sine(140, 240, RadFromDeg(10.0), 0.5, kPi / 2.0), Offset(340, 370, RadFromDeg(-25.0)),
+             Offset(375, 400, RadFromDeg(20.0)), Sine(400, 600, RadFromDeg(12.0), 0.05, 0.5)};
+  m.north = {Sine(240, 255, 3.0, 0.2), Sine(450, 465, 2.0, 0.25)};
+  m.east = {Sine(242, 254, 2.0, 0.3)};
+  return m;
+}
+
+inline SensorSettings BiasedMpu6000(unsigned seed) {
+  SensorSettings s;
+  s.seed = seed;
+  s.gyro_bias_in_imu_rad_s = RadFromDeg(0.5) * Eigen::Vector3d(1.0, -1.0, 1.0);
+  s.accel_bias_in_imu_m_s2 = 0.050 * 9.80665 * Eigen::Vector3d(1.0, -1.0, 1.0);
+  return s;
+}
+
+inline AttitudeFilterOptions OptionsFor(const SensorSettings& s) {
+  AttitudeFilterOptions o;
+  o.imu_noise = s.noise;
+  o.magnetic_declination_rad = s.declination_rad;
+  // Heading noise of one magnetometer sample: the field noise across the horizontal field.
+  o.mag_heading_sigma_rad = s.mag_noise_gauss / (s.mag_field_gauss * std::cos(s.inclination_rad));
+  o.accel_motion_sigma_m_s2 = 0.01;  // the simulated box turns about the IMU itself
+  return o;
 }
 
 }  // namespace boresight::filter_sim

@@ -15,48 +15,14 @@
 namespace boresight {
 namespace {
 
+using filter_sim::BiasedMpu6000;
+using filter_sim::MixedMotion;
 using filter_sim::Motion;
 using filter_sim::Offset;
+using filter_sim::OptionsFor;
 using filter_sim::Rate;
 using filter_sim::SensorSettings;
 using filter_sim::Sine;
-
-// 600 s: static 0-20 s; constant yaw rate 15 deg/s with gentle tilts 20-110 s; coning (10 deg at
-// 0.5 Hz) 140-240 s; accelerating back and forth (up to 7 m/s^2) while turning 240-255 s; tilted
-// static poses 300-400 s; slow mixed motion 400-600 s with another accelerating burst 450-465 s.
-Motion MixedMotion() {
-  Motion m;
-  m.yaw0_rad = RadFromDeg(30.0);
-  m.yaw = {Rate(20, 110, RadFromDeg(15.0)), Rate(240, 255, RadFromDeg(-20.0)),
-           Sine(400, 600, RadFromDeg(60.0), 0.02)};
-  m.roll = {Sine(20, 110, RadFromDeg(10.0), 0.1), Sine(140, 240, RadFromDeg(10.0), 0.5),
-            Offset(300, 330, RadFromDeg(30.0)), Offset(375, 400, RadFromDeg(-20.0)),
-            Sine(400, 600, RadFromDeg(15.0), 0.07)};
-  m.pitch = {Sine(20, 110, RadFromDeg(8.0), 0.13, 1.0),
-             Sine(140, 240, RadFromDeg(10.0), 0.5, kPi / 2.0), Offset(340, 370, RadFromDeg(-25.0)),
-             Offset(375, 400, RadFromDeg(20.0)), Sine(400, 600, RadFromDeg(12.0), 0.05, 0.5)};
-  m.north = {Sine(240, 255, 3.0, 0.2), Sine(450, 465, 2.0, 0.25)};
-  m.east = {Sine(242, 254, 2.0, 0.3)};
-  return m;
-}
-
-SensorSettings BiasedMpu6000(unsigned seed) {
-  SensorSettings s;
-  s.seed = seed;
-  s.gyro_bias_in_imu_rad_s = RadFromDeg(0.5) * Eigen::Vector3d(1.0, -1.0, 1.0);
-  s.accel_bias_in_imu_m_s2 = 0.050 * 9.80665 * Eigen::Vector3d(1.0, -1.0, 1.0);
-  return s;
-}
-
-AttitudeFilterOptions OptionsFor(const SensorSettings& s) {
-  AttitudeFilterOptions o;
-  o.imu_noise = s.noise;
-  o.magnetic_declination_rad = s.declination_rad;
-  // Heading noise of one magnetometer sample: the field noise across the horizontal field.
-  o.mag_heading_sigma_rad = s.mag_noise_gauss / (s.mag_field_gauss * std::cos(s.inclination_rad));
-  o.accel_motion_sigma_m_s2 = 0.01;  // the simulated box turns about the IMU itself
-  return o;
-}
 
 struct ErrorSummary {
   double max_tilt_deg = 0.0;  // max |roll error|, |pitch error|
