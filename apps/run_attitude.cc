@@ -1,6 +1,9 @@
 // `boresight attitude`: the attitude of the box from its raw log, by the paper's gated
 // strapdown (`--method paper`) or the error-state Kalman filter with RTS smoother
 // (`--method smoother`, the default). Writes DIR/attitude.csv and prints what was used.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -12,12 +15,17 @@
 #include "apps/command.h"
 #include "calib/estimate/pose_covariance.h"
 #include "calib/geometry/angles.h"
+#include "calib/imu/attitude_series.h"
 #include "calib/imu/filter_smoother.h"
 #include "calib/imu/paper_attitude.h"
+#include "calib/time/gps_time.h"
 #include "calib/time/log_gps_fit.h"
+#include "calib/time/photo_event_association.h"
 #include "io/attitude_writer.h"
 #include "io/dataflash/dataflash_file.h"
+#include "io/exif/read_photo_exif.h"
 #include "io/input_error.h"
+#include "io/sensor_csv/images_csv.h"
 #include "io/sensor_csv/sensor_csv_folder.h"
 #include "io/ulog/ulog_reader.h"
 
@@ -40,6 +48,113 @@ void PrintReadReport(const ReadReport& report, std::ostream& out) {
   for (const std::string& w : report.warnings) out << "warning: " << w << "\n";
 }
 
+// The photos' camera-clock times: from the EXIF of every JPEG/NEF in a folder, or images.csv.
+std::vector<PhotoClockTime> ReadPhotoTimes(const std::string& photos_folder,
+                                           const std::string& images_csv) {
+  std::vector<PhotoClockTime> photos;
+  if (!images_csv.empty()) {
+    for (const ImageCameraTime& image : ReadImagesCsv(std::filesystem::path(images_csv))) {
+      photos.push_back({image.image, image.t_cam.t_cam_s(), 0.0});
+    }
+  }
+  if (!photos_folder.empty()) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(photos_folder)) {
+      std::string extension = entry.path().extension().string();
+      for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (extension == ".jpg" || extension == ".jpeg" || extension == ".nef") {
+        files.push_back(entry.path());
+      }
+    }
+    std::sort(files.begin(), files.end());
+    for (const std::filesystem::path& file : files) {
+      const PhotoExif exif = ReadPhotoExif(file);
+      for (const std::string& w : exif.warnings) std::cerr << "warning: " << w << "\n";
+      if (!exif.t_cam_s) {
+        std::cerr << "warning: " << file.string() << ": no DateTimeOriginal, photo not timed\n";
+        continue;
+      }
+      // The EXIF time is truncated to its last digit: 1 s without SubSecTimeOriginal.
+      const double resolution_s =
+          exif.sub_sec_time_original
+              ? std::pow(10.0, -static_cast<double>(exif.sub_sec_time_original->size()))
+              : 1.0;
+      photos.push_back({exif.file_name, *exif.t_cam_s, resolution_s});
+    }
+  }
+  return photos;
+}
+
+const char* TimeSourceName(PhotoTimeSource source) {
+  switch (source) {
+    case PhotoTimeSource::kTriggerEvent:
+      return "trigger_event";
+    case PhotoTimeSource::kCameraClock:
+      return "camera_clock";
+    case PhotoTimeSource::kNone:
+      return "none";
+  }
+  return "none";
+}
+
+// Pairs the photos with the log's camera events, places each exposure in the log clock and takes
+// the attitude there; writes exposures.csv and events.csv.
+void WriteExposures(const SensorLog& log, const LogGpsFit& clock,
+                    const std::vector<PhotoClockTime>& photos, const AttitudeSeries& series,
+                    const std::filesystem::path& folder) {
+  const std::vector<std::int64_t> events_utc_ns = TriggerTimesUtcNs(clock, log.triggers);
+  const PhotoEventAssociation association = AssociatePhotosWithEvents(photos, events_utc_ns);
+  for (const std::string& w : association.warnings) std::cerr << "warning: " << w << "\n";
+  std::vector<ExposureRow> exposures;
+  std::vector<EventRow> events;
+  for (size_t i = 0; i < log.triggers.size(); ++i) {
+    const TriggerEvent& e = log.triggers[i];
+    events.push_back({static_cast<int>(i), e.source, e.sequence, e.t_log_s, events_utc_ns[i], ""});
+  }
+  int from_clock = 0;
+  for (const PhotoAssociation& a : association.photos) {
+    ExposureRow row;
+    row.image = a.image;
+    row.time_source = TimeSourceName(a.source);
+    row.event_index = a.event_index;
+    row.residual_s = a.residual_s;
+    row.t_utc_ns = a.t_utc_ns;
+    if (a.event_index >= 0) {
+      row.t_log_s = log.triggers[static_cast<size_t>(a.event_index)].t_log_s;
+      events[static_cast<size_t>(a.event_index)].paired_image = a.image;
+    } else if (a.t_utc_ns) {
+      row.t_log_s = LogSFromGpsNs(clock, GpsNsFromUtcNs(*a.t_utc_ns));
+      ++from_clock;
+    }
+    if (row.t_log_s && series.Covers(*row.t_log_s, 0.0)) {
+      const AttitudeSample at = series.At(*row.t_log_s);
+      row.ned_from_imu = YawPitchRollFromNedFromBody(at.ned_from_imu.toRotationMatrix());
+      if (at.attitude_covariance_in_ned_rad2.allFinite() &&
+          !at.attitude_covariance_in_ned_rad2.isZero()) {
+        row.sigma_yaw_pitch_roll_rad =
+            YawPitchRollSigmaRad(at.ned_from_imu, at.attitude_covariance_in_ned_rad2);
+      }
+    }
+    exposures.push_back(row);
+  }
+  const auto write = [&](const std::string& name, auto writer) {
+    const std::filesystem::path path = folder / name;
+    std::ofstream file(path.string() + ".partial");
+    writer(file);
+    file.close();
+    std::filesystem::rename(path.string() + ".partial", path);
+  };
+  write("exposures.csv", [&](std::ostream& s) { WriteExposuresCsv(s, exposures); });
+  write("events.csv", [&](std::ostream& s) { WriteEventsCsv(s, events); });
+  std::cout << photos.size() << " photos, " << log.triggers.size()
+            << " events: " << association.pairs.size() << " paired (residual RMS "
+            << association.residual_s.rms << " s), " << from_clock
+            << " timed from their EXIF time alone, " << association.unpaired_event_indices.size()
+            << " events without a photo"
+            << (association.ambiguous ? " (AMBIGUOUS: nothing paired, see warnings)" : "")
+            << "; exposures.csv, events.csv written\n";
+}
+
 }  // namespace
 
 int RunAttitude(int argc, char** argv) {
@@ -49,6 +164,8 @@ int RunAttitude(int argc, char** argv) {
   std::string method = "smoother";
   double declination_deg = 0.0;
   int every = 1;
+  std::string photos_folder;
+  std::string images_csv;
   app.add_option("--log,--apm", log_path,
                  "DataFlash .bin/.log, PX4 .ulg, or a folder with imu.csv, mag.csv, gnss.csv")
       ->required();
@@ -60,6 +177,10 @@ int RunAttitude(int argc, char** argv) {
                  "magnetic declination, degrees east (true = magnetic + declination)")
       ->capture_default_str();
   app.add_option("--every", every, "write every n-th IMU epoch")->capture_default_str();
+  app.add_option("--photos", photos_folder,
+                 "folder of photos (JPEG/NEF): pair them with the log's camera events and write "
+                 "the attitude at each exposure");
+  app.add_option("--images", images_csv, "images.csv (image,t_cam) instead of or besides photos");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -91,6 +212,7 @@ int RunAttitude(int argc, char** argv) {
   }
 
   std::vector<AttitudeRow> rows;
+  AttitudeSeries series;  // for the exposures: the full-rate series with its covariance
   try {
     if (method == "paper") {
       PaperAttitudeOptions options;
@@ -103,6 +225,7 @@ int RunAttitude(int argc, char** argv) {
                 << result.report.tilt_rejected_gyro_gate << " by rotation), "
                 << result.report.mag_updates << " magnetometer and " << result.report.course_updates
                 << " course updates\n";
+      series = result.series;
       for (const AttitudeSample& s : result.series.samples()) {
         AttitudeRow row;
         row.t_log_s = s.t_log_s;
@@ -123,6 +246,8 @@ int RunAttitude(int argc, char** argv) {
                 << result.report.mag_heading.used << " used / "
                 << result.report.mag_heading.rejected_gate << " gated\n";
       for (const AttitudeEstimate& s : result.smoothed) {
+        series.Append({s.t_log_s, s.ned_from_imu, s.attitude_covariance_in_ned_rad2,
+                       s.gyro_bias_in_imu_rad_s});
         AttitudeRow row;
         row.t_log_s = s.t_log_s;
         row.ned_from_imu = YawPitchRollFromNedFromBody(s.ned_from_imu.toRotationMatrix());
@@ -148,6 +273,16 @@ int RunAttitude(int argc, char** argv) {
     file.close();
     std::filesystem::rename(path.string() + ".partial", path);
     std::cout << rows.size() << " attitudes written to " << path.string() << "\n";
+    if (!photos_folder.empty() || !images_csv.empty()) {
+      if (!clock) {
+        std::cerr << "error: the log has no GPS time, so photos cannot be paired with its events\n";
+        return kExitSolveFailed;
+      }
+      WriteExposures(log, *clock, ReadPhotoTimes(photos_folder, images_csv), series, folder);
+    }
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInputError;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitInternal;

@@ -51,4 +51,46 @@ void WriteAttitudeCsv(std::ostream& out, const std::string& method,
   if (!out) throw std::runtime_error("attitude.csv: write failed");
 }
 
+void WriteExposuresCsv(std::ostream& out, const std::vector<ExposureRow>& rows) {
+  out << "# boresight exposures: time source, paired event, exposure time, ned_from_imu there "
+         "(degrees, 1-sigma degrees); camera_clock rows are timed from EXIF alone\n";
+  const std::vector<std::string> header = {"image",         "time_source",     "event_index",
+                                           "residual_s",    "t_log_s",         "t_utc",
+                                           "yaw_deg",       "pitch_deg",       "roll_deg",
+                                           "sigma_yaw_deg", "sigma_pitch_deg", "sigma_roll_deg"};
+  WriteCsvRecord(out, header);
+  for (const ExposureRow& r : rows) {
+    std::vector<std::string> row = {r.image,
+                                    r.time_source,
+                                    r.event_index >= 0 ? std::to_string(r.event_index) : "",
+                                    Text(r.residual_s),
+                                    r.t_log_s ? Text(*r.t_log_s) : "",
+                                    r.t_utc_ns ? FormatUtcIso(*r.t_utc_ns) : ""};
+    if (r.ned_from_imu) {
+      row.push_back(Text(WrapTo360Deg(DegFromRad(r.ned_from_imu->yaw_rad))));
+      row.push_back(Text(DegFromRad(r.ned_from_imu->pitch_rad)));
+      row.push_back(Text(DegFromRad(r.ned_from_imu->roll_rad)));
+    } else {
+      row.resize(row.size() + 3);
+    }
+    for (int i = 0; i < 3; ++i) row.push_back(Text(DegFromRad(r.sigma_yaw_pitch_roll_rad[i])));
+    WriteCsvRecord(out, row);
+  }
+  if (!out) throw std::runtime_error("exposures.csv: write failed");
+}
+
+void WriteEventsCsv(std::ostream& out, const std::vector<EventRow>& rows) {
+  out << "# boresight camera events of the log and the photo each was paired with\n";
+  const std::vector<std::string> header = {"index",   "source", "sequence",
+                                           "t_log_s", "t_utc",  "paired_image"};
+  WriteCsvRecord(out, header);
+  for (const EventRow& r : rows) {
+    WriteCsvRecord(out, std::vector<std::string>{
+                            std::to_string(r.index), r.source,
+                            r.sequence >= 0 ? std::to_string(r.sequence) : "", Text(r.t_log_s),
+                            r.t_utc_ns ? FormatUtcIso(*r.t_utc_ns) : "", r.paired_image});
+  }
+  if (!out) throw std::runtime_error("events.csv: write failed");
+}
+
 }  // namespace boresight

@@ -11,8 +11,10 @@
 
 #include "calib/geometry/angles.h"
 #include "calib/geometry/rotation.h"
+#include "calib/time/gps_time.h"
 #include "io/csv_table.h"
 #include "io/dataflash/dataflash_writer.h"
+#include "io/exif/camera_time.h"
 #include "run_boresight.h"
 
 namespace boresight {
@@ -70,7 +72,18 @@ SensorLog SimulatedLog() {
       log.gnss.push_back(fix);
     }
   }
+  // Hot-shoe pulses every 5 s from 6 s on; the pulse of the 4th photo was not logged.
+  for (int k = 0; k < 12; ++k) {
+    if (k == 3) continue;
+    log.triggers.push_back({1.0 + 6.0 + 5.0 * k, "CAM", k + 1, "", 0});
+  }
   return log;
+}
+
+// UTC of a log time (the simulated GNSS arrives 0.08 s after its fix; the fit cannot see a
+// constant delay, so it maps the arrival times onto the fixes' times).
+std::int64_t UtcNsOfLogTime(double t_log_s) {
+  return UtcNsFromGpsWeekTow(2300, 300000.0 + (t_log_s - 1.0) - 0.08);
 }
 
 class AttitudeCliTest : public ::testing::TestWithParam<std::string> {};
@@ -110,6 +123,55 @@ TEST_P(AttitudeCliTest, RecoversTheTurnFromADataflashLog) {
     ++checked;
   }
   EXPECT_GT(checked, 100);
+}
+
+TEST(AttitudeExposuresTest, PairsPhotosWithPulsesAndGivesTheAttitudeAtEachExposure) {
+  const fs::path folder = fs::temp_directory_path() / "boresight_attitude_exposures";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  {
+    std::ofstream bin(folder / "box.bin", std::ios::binary);
+    WriteDataflash(SimulatedLog(), bin);
+  }
+  // The camera clock runs 2 h 13.25 s behind UTC (a time zone and a badly set clock).
+  const std::int64_t cam_minus_utc_ns = -7213250000000LL;
+  {
+    std::ofstream images(folder / "images.csv");
+    images << "image,t_cam\n";
+    for (int k = 0; k < 12; ++k) {
+      const double t_log_s = 1.0 + 6.0 + 5.0 * k;
+      images << "IMG_" << 100 + k << ".JPG,"
+             << FormatIsoCameraTime(
+                    CameraTime::FromTCamNs(UtcNsOfLogTime(t_log_s) + cam_minus_utc_ns))
+             << "\n";
+    }
+  }
+  const testing::CommandResult run =
+      RunBoresight("attitude --log " + (folder / "box.bin").string() + " --images " +
+                       (folder / "images.csv").string() + " --out " + (folder / "out").string(),
+                   folder);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("12 photos, 11 events: 11 paired"), std::string::npos) << run.output;
+  std::ifstream csv(folder / "out" / "exposures.csv");
+  const CsvTable table = CsvTable::Parse(csv, "exposures.csv");
+  ASSERT_EQ(table.num_rows(), 12);
+  for (int row = 0; row < table.num_rows(); ++row) {
+    const std::string image = table.Text(row, table.RequireColumn("image"));
+    const int k = std::stoi(image.substr(4, 3)) - 100;
+    const std::string source = table.Text(row, table.RequireColumn("time_source"));
+    EXPECT_EQ(source, k == 3 ? "camera_clock" : "trigger_event") << image;
+    const double t_log_s = table.Number(row, table.RequireColumn("t_log_s"));
+    EXPECT_NEAR(t_log_s, 1.0 + 6.0 + 5.0 * k, k == 3 ? 0.01 : 1e-6) << image;
+    const double yaw = table.Number(row, table.RequireColumn("yaw_deg"));
+    EXPECT_NEAR(WrapTo180Deg(yaw - TrueYawDeg(t_log_s - 1.0)), 0.0, 1.0) << image;
+    EXPECT_GT(table.Number(row, table.RequireColumn("sigma_yaw_deg")), 0.0);
+  }
+  std::ifstream events_csv(folder / "out" / "events.csv");
+  const CsvTable events = CsvTable::Parse(events_csv, "events.csv");
+  ASSERT_EQ(events.num_rows(), 11);
+  for (int row = 0; row < events.num_rows(); ++row) {
+    EXPECT_FALSE(events.Text(row, events.RequireColumn("paired_image")).empty());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, AttitudeCliTest, ::testing::Values("paper", "smoother"));
