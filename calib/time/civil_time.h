@@ -18,6 +18,8 @@ struct CivilDate {
   int year = 1970;
   int month = 1;
   int day = 1;
+
+  bool operator==(const CivilDate&) const = default;
 };
 
 // A calendar date and time of day. second is 0..59: a leap second (23:59:60) has no POSIX count.
@@ -29,6 +31,8 @@ struct CivilDateTime {
   int minute = 0;               // 0..59
   int second = 0;               // 0..59
   std::int64_t nanosecond = 0;  // 0..999'999'999
+
+  bool operator==(const CivilDateTime&) const = default;
 };
 
 bool IsLeapYear(int year);

@@ -54,11 +54,6 @@ bool ParseCivil(std::string_view text, char date_separator, char time_separator,
 
 }  // namespace
 
-bool operator==(const CivilDateTime& a, const CivilDateTime& b) {
-  return a.year == b.year && a.month == b.month && a.day == b.day && a.hour == b.hour &&
-         a.minute == b.minute && a.second == b.second && a.nanosecond == b.nanosecond;
-}
-
 std::string CivilDateTimeProblem(const CivilDateTime& time) {
   auto range = [](const char* what, int value, const char* limits) {
     return std::string(what) + " " + std::to_string(value) + " is not " + limits;

@@ -19,10 +19,6 @@
 
 namespace boresight {
 
-// Field-by-field equality of calib's CivilDateTime (civil_time.h declares none), used to compare
-// parsed readings.
-bool operator==(const CivilDateTime& a, const CivilDateTime& b);
-
 // Why the fields are not a valid camera date and time ("month 13 is not 1..12", "day 29 is not a
 // day of month 2 of 2023"); empty when they are valid. Checks the years 1..9999 that EXIF and
 // images.csv can write, and every other field of CivilDateTime (second 0..59: camera clocks have

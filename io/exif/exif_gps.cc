@@ -113,7 +113,8 @@ void DecodeTime(const ExifTags& tags, ExifGps* gps) {
           return;
         }
         gps->t_utc_ns = day_ns + std::llround(*gps->time_of_day_utc_s * 1e9);
-        gps->t_utc_s = static_cast<double>(day_ns / kNsPerSecond) + *gps->time_of_day_utc_s;
+        const std::int64_t day_s = day_ns / kNsPerSecond;  // exact: midnight
+        gps->t_utc_s = static_cast<double>(day_s) + *gps->time_of_day_utc_s;
       }
     }
   }

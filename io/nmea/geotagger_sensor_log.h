@@ -4,9 +4,9 @@
 // Clock: an NMEA logger has no clock of its own, so the log clock is UTC here:
 // t_log_s = seconds since 1970-01-01T00:00:00 UTC (POSIX, t_utc_ns / 1e9), the fix's own time.
 // Each gnss sample also carries that time as GPS time (gps_week, gps_tow_s), converted from UTC
-// with the leap-second table (calib/time/gps_time.h: GpsWeekTowFromUtcNs), so that
-// t_gps = t_log + (GPS - UTC) - 315964800 s exactly; samples dated before the GPS epoch
-// (1980-01-06) keep gps_week = -1 and are counted in report.warnings. Records without a date (no
+// with the leap-second table (calib/time/gps_time.h: GpsWeekTowFromUtcNs; 2018-05-05T23:59:42
+// UTC is week 2000, tow 0 s). Samples dated before the GPS epoch (1980-01-06) keep
+// gps_week = -1 and are counted in report.warnings. Records without a date (no
 // RMC or ZDA in the stream) cannot be placed on this clock and are left out; every left-out record
 // is counted in report.warnings.
 //
