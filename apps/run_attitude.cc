@@ -17,7 +17,10 @@
 #include "calib/geometry/angles.h"
 #include "calib/imu/attitude_series.h"
 #include "calib/imu/filter_smoother.h"
+#include "calib/imu/imu_calibration.h"
+#include "calib/imu/mag_calibration.h"
 #include "calib/imu/paper_attitude.h"
+#include "calib/imu/static_detection.h"
 #include "calib/time/gps_time.h"
 #include "calib/time/log_gps_fit.h"
 #include "calib/time/photo_event_association.h"
@@ -83,6 +86,52 @@ std::vector<PhotoClockTime> ReadPhotoTimes(const std::string& photos_folder,
     }
   }
   return photos;
+}
+
+// The sensor calibration found in the log itself and applied before the attitude methods.
+struct LogCalibration {
+  std::optional<ImuCalibration> imu;  // accelerometer bias and scale (multi-position)
+  std::optional<MagCalibration> mag;  // hard and soft iron (ellipsoid fit)
+};
+
+// Multi-position accelerometer calibration from the static poses of the log, when there are
+// enough poses in different orientations and they fit well; a magnetometer ellipsoid fit when the
+// samples cover enough directions. Prints what was found, and why not when not.
+LogCalibration CalibrateFromLog(const SensorLog& log, bool accel, bool mag,
+                                double mag_field_gauss) {
+  LogCalibration out;
+  constexpr double kMaxAccelFitRms_m_s2 = 0.05;  // a worse fit is no multi-position segment
+  if (accel) {
+    try {
+      const StaticDetectionResult statics = DetectStaticIntervals(log.imu);
+      const AccelCalibration fit = CalibrateAccelerometer(statics.intervals);
+      if (fit.rms_residual_m_s2 > kMaxAccelFitRms_m_s2) {
+        throw std::runtime_error("the static poses fit with " +
+                                 std::to_string(fit.rms_residual_m_s2) + " m/s^2 rms");
+      }
+      ImuCalibration calibration;
+      calibration.accel_bias_in_imu_m_s2 = fit.bias_in_imu_m_s2;
+      calibration.accel_scale = fit.scale;
+      out.imu = calibration;
+      std::cerr << "accelerometer calibrated from " << statics.intervals.size()
+                << " static poses: bias " << fit.bias_in_imu_m_s2.transpose() << " m/s^2, scale "
+                << fit.scale.transpose() << ", rms " << fit.rms_residual_m_s2 << " m/s^2\n";
+    } catch (const std::exception& e) {
+      std::cerr << "accelerometer: not calibrated (" << e.what() << ")\n";
+    }
+  }
+  if (mag && !log.mag.empty()) {
+    try {
+      const MagCalibration fit = CalibrateMagnetometer(log.mag, mag_field_gauss);
+      out.mag = fit;
+      std::cerr << "magnetometer calibrated from " << fit.sample_count << " samples: hard iron "
+                << fit.offset_in_imu_gauss.transpose() << " gauss, coverage " << fit.coverage
+                << ", rms " << fit.rms_residual_gauss << " gauss\n";
+    } catch (const std::exception& e) {
+      std::cerr << "magnetometer: not calibrated (" << e.what() << ")\n";
+    }
+  }
+  return out;
 }
 
 const char* TimeSourceName(PhotoTimeSource source) {
@@ -166,6 +215,9 @@ int RunAttitude(int argc, char** argv) {
   int every = 1;
   std::string photos_folder;
   std::string images_csv;
+  std::string imu_calibration = "auto";
+  std::string mag_calibration = "auto";
+  double mag_field_gauss = 0.48;
   app.add_option("--log,--apm", log_path,
                  "DataFlash .bin/.log, PX4 .ulg, or a folder with imu.csv, mag.csv, gnss.csv")
       ->required();
@@ -181,6 +233,19 @@ int RunAttitude(int argc, char** argv) {
                  "folder of photos (JPEG/NEF): pair them with the log's camera events and write "
                  "the attitude at each exposure");
   app.add_option("--images", images_csv, "images.csv (image,t_cam) instead of or besides photos");
+  app.add_option("--imu-calibration", imu_calibration,
+                 "auto: multi-position accelerometer calibration from the log's static poses, "
+                 "applied when found; none: off")
+      ->check(CLI::IsMember({"auto", "none"}))
+      ->capture_default_str();
+  app.add_option("--mag-calibration", mag_calibration,
+                 "auto: hard/soft-iron ellipsoid fit of the log's magnetometer, applied when the "
+                 "samples cover enough directions; none: off")
+      ->check(CLI::IsMember({"auto", "none"}))
+      ->capture_default_str();
+  app.add_option("--mag-field-gauss", mag_field_gauss,
+                 "local Earth field strength the magnetometer fit normalises to")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -211,6 +276,8 @@ int RunAttitude(int argc, char** argv) {
     std::cerr << "note: no UTC time in the output (" << e.what() << ")\n";
   }
 
+  const LogCalibration calibration =
+      CalibrateFromLog(log, imu_calibration == "auto", mag_calibration == "auto", mag_field_gauss);
   std::vector<AttitudeRow> rows;
   AttitudeSeries series;  // for the exposures: the full-rate series with its covariance
   try {
@@ -218,6 +285,8 @@ int RunAttitude(int argc, char** argv) {
       PaperAttitudeOptions options;
       options.alignment.declination_rad = RadFromDeg(declination_deg);
       options.output_every_n_samples = every;
+      options.imu_calibration = calibration.imu;
+      options.mag_calibration = calibration.mag;
       const PaperAttitudeResult result = PaperAttitudeBaseline(options).Run(log);
       for (const std::string& w : result.report.warnings) std::cerr << "warning: " << w << "\n";
       std::cerr << "paper baseline: " << result.report.tilt_updates << " tilt updates ("
@@ -237,7 +306,14 @@ int RunAttitude(int argc, char** argv) {
       AttitudeFilterOptions options;
       options.magnetic_declination_rad = RadFromDeg(declination_deg);
       options.output_every_n_imu_samples = every;
-      const AttitudeFilterResult result = SmoothAttitude(log, options);
+      SensorLog calibrated = log;
+      if (calibration.imu) calibrated.imu = ApplyImuCalibration(*calibration.imu, log.imu);
+      if (calibration.mag) {
+        for (MagSample& m : calibrated.mag) {
+          m.mag_in_imu_gauss = ApplyMagCalibration(*calibration.mag, m.mag_in_imu_gauss);
+        }
+      }
+      const AttitudeFilterResult result = SmoothAttitude(calibrated, options);
       for (const std::string& w : result.report.warnings) std::cerr << "warning: " << w << "\n";
       std::cerr << "smoother: " << result.report.epochs << " epochs, levelling "
                 << result.report.accel_leveling.used << " used / "

@@ -174,6 +174,78 @@ TEST(AttitudeExposuresTest, PairsPhotosWithPulsesAndGivesTheAttitudeAtEachExposu
   }
 }
 
+// Six static poses joined by 90 deg turns about the box's x and y axes (the multi-position
+// routine), with an accelerometer bias: `attitude` must find and apply the calibration itself.
+TEST(AttitudeCalibrationTest, FindsTheMultiPositionSegmentAndCalibratesTheAccelerometer) {
+  const Eigen::Vector3d accel_bias_m_s2(0.3, -0.2, 0.25);
+  SensorLog log;
+  Eigen::Matrix3d ned_from_imu = Eigen::Matrix3d::Identity();
+  double t = 1.0;
+  const auto rest = [&](double duration_s) {
+    for (int i = 0; i < static_cast<int>(duration_s * 200); ++i, t += 0.005) {
+      ImuSample imu;
+      imu.t_log_s = t;
+      imu.accel_in_imu_m_s2 =
+          ned_from_imu.transpose() * Eigen::Vector3d(0, 0, -kGravity_m_s2) + accel_bias_m_s2;
+      log.imu.push_back(imu);
+    }
+  };
+  // A quarter turn about a body axis in 1 s, integrated in the same 5 ms steps as the samples.
+  const auto turn = [&](const Eigen::Vector3d& axis_in_imu) {
+    const double rate_rad_s = RadFromDeg(90.0);
+    for (int i = 0; i < 200; ++i, t += 0.005) {
+      ImuSample imu;
+      imu.t_log_s = t;
+      imu.gyro_in_imu_rad_s = rate_rad_s * axis_in_imu;
+      imu.accel_in_imu_m_s2 =
+          ned_from_imu.transpose() * Eigen::Vector3d(0, 0, -kGravity_m_s2) + accel_bias_m_s2;
+      log.imu.push_back(imu);
+      ned_from_imu =
+          ned_from_imu * Eigen::AngleAxisd(rate_rad_s * 0.005, axis_in_imu).toRotationMatrix();
+    }
+  };
+  rest(10.0);
+  for (int k = 0; k < 3; ++k) {
+    turn(Eigen::Vector3d::UnitX());  // right side down, on its side, upside down
+    rest(8.0);
+  }
+  turn(Eigen::Vector3d::UnitX());  // level again
+  turn(Eigen::Vector3d::UnitY());  // nose up
+  rest(8.0);
+  turn(-Eigen::Vector3d::UnitY());
+  turn(-Eigen::Vector3d::UnitY());  // nose down
+  rest(8.0);
+  turn(Eigen::Vector3d::UnitY());  // level
+  rest(10.0);
+
+  const fs::path folder = fs::temp_directory_path() / "boresight_attitude_calibration";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  {
+    std::ofstream bin(folder / "box.bin", std::ios::binary);
+    WriteDataflash(log, bin);
+  }
+  const testing::CommandResult run =
+      RunBoresight("attitude --log " + (folder / "box.bin").string() +
+                       " --method smoother "
+                       "--out " +
+                       (folder / "out").string(),
+                   folder);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const size_t at = run.output.find("accelerometer calibrated from ");
+  ASSERT_NE(at, std::string::npos) << run.output;
+  std::istringstream line(run.output.substr(run.output.find("bias ", at) + 5));
+  Eigen::Vector3d bias;
+  line >> bias.x() >> bias.y() >> bias.z();
+  EXPECT_LT((bias - accel_bias_m_s2).norm(), 0.02) << run.output;
+  // Back at rest and level at the end: roll and pitch come out level, the bias having been removed.
+  std::ifstream csv(folder / "out" / "attitude.csv");
+  const CsvTable table = CsvTable::Parse(csv, "attitude.csv");
+  const int last = table.num_rows() - 1;
+  EXPECT_NEAR(table.Number(last, table.RequireColumn("roll_deg")), 0.0, 0.3);
+  EXPECT_NEAR(table.Number(last, table.RequireColumn("pitch_deg")), 0.0, 0.3);
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, AttitudeCliTest, ::testing::Values("paper", "smoother"));
 
 TEST(AttitudeCliErrorTest, MissingLogIsAnInputError) {
