@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/command.h"
+#include "apps/output_file.h"
 #include "calib/estimate/pose_covariance.h"
 #include "calib/geometry/angles.h"
 #include "calib/imu/attitude_series.h"
@@ -186,15 +187,9 @@ void WriteExposures(const SensorLog& log, const LogGpsFit& clock,
     }
     exposures.push_back(row);
   }
-  const auto write = [&](const std::string& name, auto writer) {
-    const std::filesystem::path path = folder / name;
-    std::ofstream file(path.string() + ".partial");
-    writer(file);
-    file.close();
-    std::filesystem::rename(path.string() + ".partial", path);
-  };
-  write("exposures.csv", [&](std::ostream& s) { WriteExposuresCsv(s, exposures); });
-  write("events.csv", [&](std::ostream& s) { WriteEventsCsv(s, events); });
+  WriteFileAtomically(folder / "exposures.csv",
+                      [&](std::ostream& s) { WriteExposuresCsv(s, exposures); });
+  WriteFileAtomically(folder / "events.csv", [&](std::ostream& s) { WriteEventsCsv(s, events); });
   std::cout << photos.size() << " photos, " << log.triggers.size()
             << " events: " << association.pairs.size() << " paired (residual RMS "
             << association.residual_s.rms << " s), " << from_clock
@@ -344,10 +339,7 @@ int RunAttitude(int argc, char** argv) {
     const std::filesystem::path folder(out);
     std::filesystem::create_directories(folder);
     const std::filesystem::path path = folder / "attitude.csv";
-    std::ofstream file(path.string() + ".partial");
-    WriteAttitudeCsv(file, method, rows);
-    file.close();
-    std::filesystem::rename(path.string() + ".partial", path);
+    WriteFileAtomically(path, [&](std::ostream& s) { WriteAttitudeCsv(s, method, rows); });
     std::cout << rows.size() << " attitudes written to " << path.string() << "\n";
     if (!photos_folder.empty() || !images_csv.empty()) {
       if (!clock) {

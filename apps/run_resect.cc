@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/command.h"
+#include "apps/output_file.h"
 #include "apps/resect_job.h"
 #include "apps/version.h"
 #include "apps/yaml_fields.h"
@@ -126,20 +127,6 @@ void PrintCameraAndCheckPoints(const ResectReport& report, const std::vector<Poi
         << p.sigma_in_world_m.z() << ") m\n";
     out.unsetf(std::ios::fixed);
   }
-}
-
-template <typename Write>
-void WriteFile(const std::filesystem::path& path, Write write) {
-  // Written beside the target and renamed, so a failed run never leaves a half-written file.
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-    write(out);
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::filesystem::rename(temporary, path);
 }
 
 int Resect(const ResectJob& job) {
@@ -262,13 +249,14 @@ int Resect(const ResectJob& job) {
 
   const std::filesystem::path out(job.out);
   std::filesystem::create_directories(out);
-  WriteFile(out / "poses.csv", [&](std::ostream& s) { WritePosesCsv(s, poses); });
-  WriteFile(out / "poses.json", [&](std::ostream& s) { WritePosesJson(s, report); });
+  WriteFileAtomically(out / "poses.csv", [&](std::ostream& s) { WritePosesCsv(s, poses); });
+  WriteFileAtomically(out / "poses.json", [&](std::ostream& s) { WritePosesJson(s, report); });
   if (report.bundle_adjusted) {
-    WriteFile(out / "points.csv", [&](std::ostream& s) { WritePointsCsv(s, points); });
+    WriteFileAtomically(out / "points.csv", [&](std::ostream& s) { WritePointsCsv(s, points); });
   }
-  WriteFile(out / "residuals.csv", [&](std::ostream& s) { WriteResidualsCsv(s, residuals); });
-  WriteFile(out / "camera.yaml", [&](std::ostream& s) {
+  WriteFileAtomically(out / "residuals.csv",
+                      [&](std::ostream& s) { WriteResidualsCsv(s, residuals); });
+  WriteFileAtomically(out / "camera.yaml", [&](std::ostream& s) {
     CameraYamlWriteOptions options;
     options.comment = report.bundle_adjusted && !job.bundle.self_calibrate.empty()
                           ? "camera adjusted by boresight resect (self-calibration)"

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/command.h"
+#include "apps/output_file.h"
 #include "calib/sim/facade_scene.h"
 #include "io/camera_yaml.h"
 #include "io/control_points_io.h"
@@ -15,18 +16,6 @@
 #include "io/poses_writer.h"
 
 namespace boresight::apps {
-namespace {
-
-template <typename Write>
-void WriteTo(const std::filesystem::path& path, Write write) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  write(out);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-}  // namespace
-
 int RunSimulateFacade(int argc, char** argv) {
   CLI::App app{"Simulate a façade control campaign with known truth (level local ENU world).",
                "boresight simulate-facade"};
@@ -58,11 +47,11 @@ int RunSimulateFacade(int argc, char** argv) {
     const FacadeScene scene = SimulateFacadeScene(options);
     const std::filesystem::path folder(out);
     std::filesystem::create_directories(folder);
-    WriteTo(folder / "control_points.csv",
-            [&](std::ostream& s) { WriteControlPointsCsv(s, scene.control_points); });
-    WriteTo(folder / "observations.csv",
-            [&](std::ostream& s) { WriteObservationsCsv(s, scene.observations); });
-    WriteTo(folder / "camera.yaml", [&](std::ostream& s) {
+    WriteFileAtomically(folder / "control_points.csv",
+                        [&](std::ostream& s) { WriteControlPointsCsv(s, scene.control_points); });
+    WriteFileAtomically(folder / "observations.csv",
+                        [&](std::ostream& s) { WriteObservationsCsv(s, scene.observations); });
+    WriteFileAtomically(folder / "camera.yaml", [&](std::ostream& s) {
       CameraYamlWriteOptions yaml;
       yaml.comment =
           "true camera of the simulated campaign (seed " + std::to_string(options.seed) + ")";
@@ -77,7 +66,8 @@ int RunSimulateFacade(int argc, char** argv) {
       p.world_from_cam = image.world_from_cam;
       truth.push_back(p);
     }
-    WriteTo(folder / "truth_poses.csv", [&](std::ostream& s) { WritePosesCsv(s, truth); });
+    WriteFileAtomically(folder / "truth_poses.csv",
+                        [&](std::ostream& s) { WritePosesCsv(s, truth); });
     std::vector<ControlPoint> true_points;
     for (const auto& [id, x] : scene.true_points_in_world_m) {
       ControlPoint p;
@@ -85,9 +75,9 @@ int RunSimulateFacade(int argc, char** argv) {
       p.point_in_world_m = x;
       true_points.push_back(p);
     }
-    WriteTo(folder / "truth_points.csv",
-            [&](std::ostream& s) { WriteControlPointsCsv(s, true_points); });
-    WriteTo(folder / "truth_blunders.csv", [&](std::ostream& s) {
+    WriteFileAtomically(folder / "truth_points.csv",
+                        [&](std::ostream& s) { WriteControlPointsCsv(s, true_points); });
+    WriteFileAtomically(folder / "truth_blunders.csv", [&](std::ostream& s) {
       s << "# observations of observations.csv that carry a simulated gross error\n";
       WriteCsvRecord(s, std::vector<std::string>{"image", "point_id"});
       for (size_t i : scene.blunder_indices) {
@@ -95,7 +85,7 @@ int RunSimulateFacade(int argc, char** argv) {
         WriteCsvRecord(s, std::vector<std::string>{o.image_name, o.point_id});
       }
     });
-    WriteTo(folder / "resect.yaml", [&](std::ostream& s) {
+    WriteFileAtomically(folder / "resect.yaml", [&](std::ostream& s) {
       s << "# Campaign file for `boresight resect --config resect.yaml` (paths relative to it).\n"
         << "control: control_points.csv\n"
         << "observations: observations.csv\n"
